@@ -85,6 +85,11 @@ def joint_frames(chain: Chain, q: np.ndarray) -> Frames:
     return Frames(T=T, T_parent=T_parent, T_tool=T[:, -1] @ chain.T_last_tool)
 
 
+def com_positions(frames: Frames, com: np.ndarray) -> np.ndarray:
+    """(N, n, 3) base-frame positions [m] of the link COMs given in joint frames, com (n, 3)."""
+    return frames.o + np.einsum("bnij,nj->bni", frames.R, com)
+
+
 def jacobian_at(frames: Frames, prismatic: np.ndarray, p: np.ndarray, upto: int | None = None) -> np.ndarray:
     """(N, 6, n) geometric Jacobian of the point p (N, 3) carried by link ``upto`` (default last).
 

@@ -21,7 +21,7 @@ LIBRARY_ORDER = ("SS", "SC", "SN", "CS", "CC", "CR", "NS", "NN", "NR", "RC", "RN
 
 TOP_KEYS = {"name", "title", "convention", "gravity", "poses", "joints", "tool", "classification", "source", "description"}
 JOINT_KEYS = {"type", "alpha", "a", "d", "theta", "limits", "link", "motor", "friction", "name"}
-LINK_KEYS = {"mass", "com", "inertia", "shape"}
+LINK_KEYS = {"mass", "com", "inertia", "shape", "lumped"}
 INERTIA_KEYS = ("xx", "yy", "zz", "xy", "xz", "yz")
 SHAPE_KEYS = {
     "box": {"kind", "size", "center", "density", "color"},
@@ -160,11 +160,14 @@ def _link(table: dict, where: Where) -> Link:
         raise RobotFileError(f"{where.at('link.mass')}: must be >= 0, got {mass:g}")
     scale = mass / s_mass if s_mass > 0.0 else 0.0
     com = vector(table["com"], 3, where.at("link.com")) if "com" in table else s_com
-    inertia = _inertia(table["inertia"], where) if "inertia" in table else s_inertia * scale
+    lumped = table.get("lumped", False)
+    if not isinstance(lumped, bool):
+        raise RobotFileError(f"{where.at('link.lumped')}: must be true or false, got {lumped!r}")
+    inertia = _inertia(table["inertia"], where, rigid_body=not lumped) if "inertia" in table else s_inertia * scale
     return Link(mass=float(mass), com=com, inertia=inertia, shape=shape, mass_from_shape=len(given) < 3)
 
 
-def _inertia(table: object, where: Where) -> np.ndarray:
+def _inertia(table: object, where: Where, rigid_body: bool = True) -> np.ndarray:
     at = where.at("link.inertia")
     if not isinstance(table, dict):
         raise RobotFileError(f"{at}: must be a table {{ xx, yy, zz, xy, xz, yz }} [kg m^2] about the COM")
@@ -174,17 +177,23 @@ def _inertia(table: object, where: Where) -> np.ndarray:
         raise RobotFileError(f"{at}.{missing[0]}: missing")
     xx, yy, zz, xy, xz, yz = (number(table[k], f"{at}.{k}") for k in INERTIA_KEYS)
     inertia = np.array([[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]])
-    check_inertia(inertia, at)
+    check_inertia(inertia, at, rigid_body)
     return inertia
 
 
-def check_inertia(inertia: np.ndarray, at: str) -> None:
-    """Raise RobotFileError unless ``inertia`` (3, 3) is physical: PSD and triangle inequality."""
+def check_inertia(inertia: np.ndarray, at: str, rigid_body: bool = True) -> None:
+    """Raise RobotFileError unless ``inertia`` (3, 3) is PSD and, for a rigid body, meets the triangle inequality.
+
+    ``rigid_body=False`` is for links the file marks ``lumped = true``: an
+    identified or lumped model that no single rigid body has (the PUMA 560
+    consensus data give link 1 only Iyy = 0.35 about its joint axis, and
+    link 3 moments 0.066 + 0.0125 < 0.086); only PSD is required there.
+    """
     principal = np.linalg.eigvalsh(inertia)
     tol = 1e-9 * max(float(np.trace(inertia)), 1e-12)
     if principal[0] < -tol:
         raise RobotFileError(f"{at}: not positive semi-definite (principal moments {np.round(principal, 9).tolist()})")
-    if principal[0] + principal[1] < principal[2] - tol:
+    if rigid_body and principal[0] + principal[1] < principal[2] - tol:
         raise RobotFileError(
             f"{at}: violates the triangle inequality I1 + I2 >= I3 (principal moments {np.round(principal, 9).tolist()})"
         )

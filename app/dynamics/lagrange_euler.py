@@ -24,7 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from app.chain import Chain
-from app.kinematics import cross, joint_frames
+from app.kinematics import com_positions, cross, joint_frames
 from app.transforms import skew
 
 
@@ -50,7 +50,7 @@ def link_jacobians(chain: Chain, q: np.ndarray) -> LinkJacobians:
     frames = joint_frames(chain, q)
     R, z, o = frames.R, frames.z, frames.o
     n = chain.n
-    p_c = o + np.einsum("bnij,nj->bni", R, chain.com)
+    p_c = com_positions(frames, chain.com)
     Iw = R @ chain.inertia[None] @ np.swapaxes(R, -1, -2)
     lower = np.tril(np.ones((n, n), dtype=bool))  # [i, j]: joint j moves link i
     prism = chain.prismatic[None, None, :, None]

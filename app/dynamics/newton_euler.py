@@ -16,7 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from app.chain import Chain
-from app.kinematics import cross, parent_transforms
+from app.kinematics import com_positions, cross, joint_frames, parent_transforms
 
 
 @dataclass(frozen=True)
@@ -144,3 +144,37 @@ def coriolis_matrix(chain: Chain, q: np.ndarray, qd: np.ndarray) -> np.ndarray:
     qds = np.concatenate([qd[:, None] + steps, qd[:, None] - steps], axis=1).reshape(-1, n)
     c = coriolis_vector(chain, qs, qds).reshape(B, 2, n, n)
     return coriolis_matrix_from(c[:, 0].swapaxes(1, 2), c[:, 1].swapaxes(1, 2), h)
+
+
+def inverse_dynamics(chain: Chain, q: np.ndarray, qd: np.ndarray, qdd: np.ndarray) -> np.ndarray:
+    """tau (B, n) with the chain's gravity."""
+    return rne(chain, q, qd, qdd, chain.gravity).tau
+
+
+def kinetic_energy(chain: Chain, q: np.ndarray, qd: np.ndarray) -> np.ndarray:
+    """K (B,) [J] = sum_i (m_i |v_ci|^2 + w_i . I_i w_i) / 2 (toolbox paper eq. 4), link velocities by the outward pass.
+
+    v_i = R^T (v_{i-1} + w_{i-1} x p_i) (+ qd_i z for P); v_ci = v_i + w_i x pc_i; all in frame i.
+    """
+    B, n = q.shape
+    T = parent_transforms(chain, q)
+    w = np.zeros((B, 3))
+    v = np.zeros((B, 3))
+    K = np.zeros(B)
+    for i in range(n):
+        R, p = T[:, i, :3, :3], T[:, i, :3, 3]
+        v = _mtv(R, v + cross(w, p))
+        w = _mtv(R, w)
+        if chain.prismatic[i]:
+            v = v + _along_z(qd[:, i])
+        else:
+            w = w + _along_z(qd[:, i])
+        vc = v + cross(w, np.broadcast_to(chain.com[i], (B, 3)))
+        K += 0.5 * (chain.mass[i] * np.einsum("bi,bi->b", vc, vc) + np.einsum("bi,ij,bj->b", w, chain.inertia[i], w))
+    return K
+
+
+def potential_energy(chain: Chain, q: np.ndarray) -> np.ndarray:
+    """P (B,) [J] = -sum_i m_i g . p_ci (toolbox paper eq. 11), COM positions by forward kinematics."""
+    p_c = com_positions(joint_frames(chain, q), chain.com)
+    return -np.einsum("i,x,bix->b", chain.mass, chain.gravity, p_c)
