@@ -71,14 +71,13 @@ def _add_serve(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--host", default="127.0.0.1", help="bind address (default loopback; 0.0.0.0 serves a classroom)")
     p.add_argument("--port", type=int, default=8080, help="port (the next free one is used if taken)")
     p.add_argument("--shared", action="store_true", help="one shared session for every browser (lecture mode)")
-    p.add_argument("--export-dir", default="export", help="folder for server-side exports (default ./export)")
     p.set_defaults(run=_run_serve)
 
 
 def _run_serve(args: argparse.Namespace) -> int:
     from app.ui.server import serve
 
-    return serve(args.robot, host=args.host, port=args.port, shared=args.shared, export_dir=args.export_dir)
+    return serve(args.robot, host=args.host, port=args.port, shared=args.shared)
 
 
 def _add_screenshot(sub: argparse._SubParsersAction) -> None:

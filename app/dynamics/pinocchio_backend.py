@@ -8,6 +8,8 @@ placement is Craig's fixed part Rx(alpha) Tx(a) Rz(theta) Tz(d).
 
 from __future__ import annotations
 
+import threading
+import weakref
 from dataclasses import dataclass
 
 import numpy as np
@@ -20,15 +22,15 @@ TOOL = "tool"
 
 @dataclass(frozen=True, eq=False)
 class PinocchioModel:
-    """A pinocchio Model built from a Chain, its Data, and the tool frame id."""
+    """A pinocchio Model built from a Chain, a Data for the calling thread, and the tool frame id."""
 
     model: pin.Model
     data: pin.Data
     tool: int
 
 
-def build_model(chain: Chain) -> PinocchioModel:
-    """pinocchio.Model of ``chain``: joint i is RZ or PZ placed at T_parent_joint[i]."""
+def build_model(chain: Chain) -> tuple[pin.Model, int]:
+    """pinocchio.Model of ``chain`` (joint i is RZ or PZ placed at T_parent_joint[i]) and its tool frame id."""
     model = pin.Model()
     model.name = "robodyn"
     parent = 0
@@ -40,21 +42,30 @@ def build_model(chain: Chain) -> PinocchioModel:
     frame = pin.Frame(TOOL, parent, 0, pin.SE3(chain.T_last_tool), pin.FrameType.OP_FRAME)
     tool = model.addFrame(frame)
     model.gravity = pin.Motion(np.concatenate([chain.gravity, np.zeros(3)]))
-    return PinocchioModel(model=model, data=model.createData(), tool=tool)
+    return model, tool
 
 
-_CACHE: dict[int, tuple[Chain, PinocchioModel]] = {}
+_MODELS: "weakref.WeakKeyDictionary[Chain, tuple[pin.Model, int]]" = weakref.WeakKeyDictionary()
+_LOCK = threading.Lock()
+_THREAD = threading.local()
 
 
 def model_of(chain: Chain) -> PinocchioModel:
-    """The (cached) Pinocchio model of ``chain``; one Data per chain, used by one thread at a time."""
-    hit = _CACHE.get(id(chain))
-    if hit is None or hit[0] is not chain:
-        if len(_CACHE) > 64:
-            _CACHE.clear()
-        hit = (chain, build_model(chain))
-        _CACHE[id(chain)] = hit
-    return hit[1]
+    """The Pinocchio model of ``chain`` (built once, shared read-only) with this thread's own Data.
+
+    pinocchio.Data is scratch space written by every algorithm, so two web
+    sessions computing the same robot at once must not share one.
+    """
+    with _LOCK:
+        if chain not in _MODELS:
+            _MODELS[chain] = build_model(chain)
+        model, tool = _MODELS[chain]
+    datas = getattr(_THREAD, "datas", None)
+    if datas is None:
+        datas = _THREAD.datas = weakref.WeakKeyDictionary()
+    if chain not in datas:
+        datas[chain] = model.createData()
+    return PinocchioModel(model=model, data=datas[chain], tool=tool)
 
 
 def _symmetric_upper(M: np.ndarray) -> np.ndarray:

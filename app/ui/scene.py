@@ -1,0 +1,111 @@
+"""The 3D scene of one session: a solid robot, its goal-pose ghost, frames and COM markers.
+
+Meshes are sent once per robot; after that, animation only moves one scene
+node per link (``T_world_link`` from the forward kinematics), grouped in one
+``atomic()`` block so a pose arrives whole.  Node names: ``/robot/L{i}``
+(link i; L0 is the fixed base), meshes are their children.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from contextlib import AbstractContextManager
+from typing import Any
+
+import numpy as np
+import trimesh
+
+from app.kinematics import link_frames
+from app.robot import Robot
+from app.transforms import quat_wxyz
+from app.ui.meshes import com_markers, robot_visuals
+
+GHOST_OPACITY = 0.22
+
+
+def robot_size(robot: Robot) -> float:
+    """A length scale [m] for frames and markers: the tool's distance from the base at home, at least 0.3 m."""
+    T = link_frames(robot, robot.pose("home") if "home" in robot.poses else np.clip(np.zeros(robot.n), robot.lower, robot.upper))
+    return max(float(np.max(np.linalg.norm(T[:, :3, 3], axis=1))), 0.3)
+
+
+class RobotScene:
+    """Scene nodes of one robot in one client (or the shared server scene)."""
+
+    def __init__(self, scene: Any, atomic: Callable[[], AbstractContextManager], robot: Robot) -> None:
+        self.scene, self.atomic, self.robot = scene, atomic, robot
+        self.size = robot_size(robot)
+        self.roots = [scene.add_frame(name, show_axes=False) for name in ("/robot", "/ghost")]
+        self.nodes = self._add_robot("/robot", opacity=None)
+        self.ghost = self._add_robot("/ghost", opacity=GHOST_OPACITY)
+        self.axes = [scene.add_frame(f"/robot/L{i}/axes", axes_length=0.12 * self.size, axes_radius=0.006 * self.size, visible=False)
+                     for i in range(robot.n + 1)]
+        self.coms = [scene.add_icosphere(f"/robot/L{i}/com", radius=0.025 * self.size, color=(250, 200, 0), position=tuple(p), visible=False)
+                     for i, p in com_markers(robot)]
+        for node in self.ghost:
+            node.visible = False
+
+    def _add_robot(self, root: str, opacity: float | None) -> list[Any]:
+        nodes = [self.scene.add_frame(f"{root}/L{i}", show_axes=False) for i in range(self.robot.n + 1)]
+        for visual in robot_visuals(self.robot):
+            mesh: trimesh.Trimesh = visual.mesh
+            self.scene.add_mesh_simple(
+                f"{root}/L{visual.link}/{visual.name.replace('/', '_')}",
+                vertices=np.asarray(mesh.vertices, dtype=np.float32),
+                faces=np.asarray(mesh.faces, dtype=np.uint32),
+                color=visual.color,
+                opacity=opacity,
+                cast_shadow=opacity is None,
+                receive_shadow=opacity is None,
+            )
+        return nodes
+
+    def _place(self, nodes: list[Any], q: np.ndarray) -> None:
+        T = link_frames(self.robot, q)
+        wxyz = quat_wxyz(T[:, :3, :3])
+        with self.atomic():
+            for node, pos, quat in zip(nodes, T[:, :3, 3], wxyz):
+                node.position = tuple(float(v) for v in pos)
+                node.wxyz = tuple(float(v) for v in quat)
+
+    def set_pose(self, q: np.ndarray) -> None:
+        """Move the robot to joint values q (n,) [rad | m]."""
+        self._place(self.nodes, q)
+
+    def set_ghost(self, q: np.ndarray) -> None:
+        """Pose the translucent ghost (the goal configuration)."""
+        self._place(self.ghost, q)
+
+    def show(self, frames: bool | None = None, coms: bool | None = None, ghost: bool | None = None) -> None:
+        """Toggle link frames, centre-of-mass markers and the goal ghost."""
+        with self.atomic():
+            for flag, handles in ((frames, self.axes), (coms, self.coms), (ghost, self.ghost)):
+                if flag is not None:
+                    for handle in handles:
+                        handle.visible = flag
+
+    def remove(self) -> None:
+        """Remove every node of this robot (switching robots); children go with their roots."""
+        for root in self.roots:
+            root.remove()
+
+
+def camera_view(size: float) -> tuple[tuple[float, float, float], tuple[float, float, float]]:
+    """(position, look_at) [m] of a three-quarter view that frames a robot of length scale ``size``."""
+    look_at = (0.0, 0.0, 0.45 * size)
+    return (look_at[0] + 1.9 * size, look_at[1] - 2.3 * size, look_at[2] + 1.1 * size), look_at
+
+
+def frame_camera(camera: Any, size: float) -> None:
+    """Point a viser camera (a client's, or the server's initial camera) at the robot."""
+    position, look_at = camera_view(size)
+    camera.position, camera.look_at = position, look_at
+
+
+def add_environment(scene: Any, size: float) -> None:
+    """Ground grid (z = 0 in the base frame, z up) and lights, once per client."""
+    scene.set_up_direction("+z")
+    extent = max(4.0, 4.0 * size)
+    scene.add_grid("/ground", width=extent, height=extent, plane="xy", cell_size=0.1, section_size=0.5,
+                   cell_color=(215, 215, 215), section_color=(160, 160, 160), shadow_opacity=0.2)
+    scene.configure_default_lights(enabled=True, cast_shadow=True)
