@@ -57,12 +57,30 @@ def resolve(name_or_path: str | os.PathLike) -> Path:
     raise RobotFileError(f"unknown robot {text!r}; the library has: {', '.join(robot_names())}")
 
 
+_CACHE: dict[tuple[str, int, int], Robot] = {}
+
+
 def load_robot(name_or_path: str | os.PathLike) -> Robot:
     """Load and validate a robot by library name or ``.toml`` path.
 
-    Raises RobotFileError (one message: file, joint, field) on any problem.
+    Robots are immutable, so a file that has not changed (same path, size and
+    modification time) is parsed once and shared.  Raises RobotFileError (one
+    message: file, joint, field) on any problem.
     """
     path = resolve(name_or_path)
+    try:
+        stat = path.stat()
+    except OSError as exc:
+        raise RobotFileError(f"{path}: cannot read: {exc}") from None
+    key = (str(path.resolve()), stat.st_mtime_ns, stat.st_size)
+    if key not in _CACHE:
+        if len(_CACHE) > 256:
+            _CACHE.clear()
+        _CACHE[key] = _parse_file(path)
+    return _CACHE[key]
+
+
+def _parse_file(path: Path) -> Robot:
     shown = _shown(path)
     try:
         data = tomllib.loads(path.read_text(encoding="utf-8"))
