@@ -102,13 +102,20 @@ def _add_bench(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--robot", default="puma560")
     p.add_argument("--repeat", type=int, default=200, help="timed repetitions per row")
     p.add_argument("--symbolic", action="store_true", help="also time the symbolic derivations")
+    p.add_argument("--latency", action="store_true", help="also measure slider-to-plot latency in headless Chromium")
+    p.add_argument("--changes", type=int, default=50, help="goal changes for --latency (default 50)")
     p.set_defaults(run=_run_bench)
 
 
 def _run_bench(args: argparse.Namespace) -> int:
     from app.bench import run_bench
 
-    print(run_bench(args.robot, repeat=args.repeat, symbolic=args.symbolic))
+    print(run_bench(args.robot, repeat=args.repeat, symbolic=args.symbolic), flush=True)
+    if args.latency:
+        from app.ui.latency import measure
+
+        print("\nslider-to-plot latency (headless Chromium, software WebGL)\n")
+        print(measure(changes=args.changes).table())
     return 0
 
 

@@ -29,11 +29,16 @@ def to_si(robot: Robot, values: np.ndarray) -> np.ndarray:
     return np.where(robot.chain.prismatic, values, np.deg2rad(values))
 
 
-def robot_label(name: str) -> str:
-    """Picker label: code, joint types, family and title."""
-    robot = load_robot(name)
-    family = robot.classification.family or robot.classification.status
-    return f"{name} · {robot.joint_types[:3]} · {family} — {robot.title}"[:90]
+def robot_label(robot: Robot) -> str:
+    """Picker label: code, family and title, e.g. "NS · Stanford arm · Stanford arm (R R P) with Euler wrist"."""
+    title = robot.title.split(": ", 1)[1] if robot.title.startswith(f"{robot.name}: ") else robot.title
+    family = robot.classification.family or robot.classification.status or robot.joint_types
+    return f"{robot.name} · {family} · {title}"[:96]
+
+
+def robot_labels() -> dict[str, str]:
+    """Library robot name -> picker label, in library order."""
+    return {name: robot_label(load_robot(name)) for name in robot_names()}
 
 
 @dataclass
@@ -96,11 +101,13 @@ class Controls:
     status: Any
 
 
-def build_controls(gui: Any, robot: Robot, method: str) -> Controls:
+def build_controls(gui: Any, robot: Robot, method: str) -> tuple[Controls, dict[str, str]]:
     """The control panel for ``robot`` (joint sliders are filled by the session)."""
-    names = robot_names()
+    labels = robot_labels()
+    if robot.name not in labels:
+        labels[robot.name] = robot_label(robot)
     with gui.add_folder("Robot"):
-        robot_h = gui.add_dropdown("Robot", options=names, initial_value=robot.name if robot.name in names else names[0],
+        robot_h = gui.add_dropdown("Robot", options=list(labels.values()), initial_value=labels[robot.name],
                                    hint="the sixteen two-letter-code arms with Euler wrist, then classic robots")
         info = gui.add_markdown("")
         method_h = gui.add_dropdown("Method", options=list(METHOD_TITLES.values()), initial_value=METHOD_TITLES[method],
@@ -132,6 +139,7 @@ def build_controls(gui: Any, robot: Robot, method: str) -> Controls:
         download_json = gui.add_button("Download run (JSON)")
         download_urdf = gui.add_button("Download robot (URDF)")
     status = gui.add_markdown("")
-    return Controls(robot_h, info, method_h, initial, goal, q0_text, q1_text, apply_text, profile, duration, steps, live, update,
+    controls = Controls(robot_h, info, method_h, initial, goal, q0_text, q1_text, apply_text, profile, duration, steps, live, update,
                     step, play, loop, speed, show_frames, show_coms, show_ghost, download_csv, download_json, download_urdf,
-                    agreement, status)
+                        agreement, status)
+    return controls, {label: name for name, label in labels.items()}

@@ -1,4 +1,4 @@
-"""The dockable dynamics panel: one tab per group of quantities, plots and tables.
+"""The dockable dynamics panels: one tab per group of quantities, and the numeric values.
 
 Tab labels follow the toolbox paper's buttons (Torque, M.M., C.C., J.A.,
 C.A., C.F., Num. Val.).  A new run rebuilds every figure; a new step only
@@ -43,6 +43,7 @@ class DynamicsPanel:
     """Handles of the dynamics panel and the figures of the current run."""
 
     panel: Any
+    values: Any
     plots: dict[str, Any]
     mass_row: Any
     mass_table: Any
@@ -97,7 +98,8 @@ def _empty() -> PlotlyJSON:
 
 
 def build_dynamics_panel(gui: Any, n: int) -> DynamicsPanel:
-    """A right-docked panel with the plot tabs, the numeric values and the equations tab."""
+    """A right-docked panel with the plot tabs and the equations tab, and the numeric values docked below it
+    (always in view, like the paper's Num. Val. window beside its plots)."""
     panel = gui.add_panel()
     handles: dict[str, Any] = {}
     mass_row = mass_table = None
@@ -110,9 +112,12 @@ def build_dynamics_panel(gui: Any, n: int) -> DynamicsPanel:
                 handles[kind] = gui.add_plotly(_empty(), config=PLOTLY_CONFIG, aspect=0.9 if kind == "mass_heatmap" else 0.75)
             if kinds == ("mass_row", "mass_heatmap"):
                 mass_table = gui.add_html("")
-    with panel.add_tab("Num. Val."):
-        numbers = gui.add_html("")
     equations_tab = panel.add_tab("Equations")
     panel.dock_right()
-    panel.set_width(560)
-    return DynamicsPanel(panel=panel, plots=handles, mass_row=mass_row, mass_table=mass_table, numbers=numbers, equations_tab=equations_tab)
+    panel.set_width(600)
+    values = gui.add_panel()
+    with values.add_tab("Num. Val."):
+        numbers = gui.add_html("")
+    values.dock_below(panel)
+    return DynamicsPanel(panel=panel, values=values, plots=handles, mass_row=mass_row, mass_table=mass_table, numbers=numbers,
+                         equations_tab=equations_tab)

@@ -1,7 +1,8 @@
 """Pixel checks on screenshots (PNG bytes), for "is the robot drawn" and "did it move".
 
-The scene background and the ground grid are white and grey; every robot
-link is coloured, so saturated pixels measure how much robot is in view.
+The scene background, the ground grid and shadows are white and light grey;
+robot links are coloured or dark, so those pixels measure how much robot is
+in view.
 PNG decoding uses imageio, which viser already depends on.
 """
 
@@ -17,15 +18,11 @@ def decode(png: bytes) -> np.ndarray:
     return image[..., :3] if image.ndim == 3 else np.repeat(image[..., None], 3, axis=2)
 
 
-def saturated_fraction(png: bytes, threshold: int = 40) -> float:
-    """Fraction of pixels whose max - min channel exceeds ``threshold`` (coloured, not white/grey)."""
+def non_background_fraction(png: bytes, threshold: int = 40, dark: int = 110) -> float:
+    """Fraction of pixels that are coloured or dark (robot), not white/light grey (background, grid, shadow)."""
     rgb = decode(png).astype(np.int16)
-    return float(np.mean(rgb.max(axis=2) - rgb.min(axis=2) > threshold))
-
-
-def non_background_fraction(png: bytes) -> float:
-    """Fraction of coloured pixels (see :func:`saturated_fraction`)."""
-    return saturated_fraction(png)
+    coloured = rgb.max(axis=2) - rgb.min(axis=2) > threshold
+    return float(np.mean(coloured | (rgb.max(axis=2) < dark)))
 
 
 def changed_fraction(a: bytes, b: bytes, threshold: int = 30) -> float:

@@ -49,8 +49,13 @@ def _step_axis(terms: TrajectoryTerms) -> dict:
     return {**AXIS, "title": {"text": f"time step k (t = k · {terms.t[-1]:g} s / {n})"}, "range": [-0.5, n + 0.5]}
 
 
-def series_figure(title: str, terms: TrajectoryTerms, Y: np.ndarray, names: list[str], y_title: str, step: int, log: bool = False) -> dict:
-    """Lines of Y (N, m) against the step, one trace per column, with a marker at ``step``."""
+def series_figure(title: str, terms: TrajectoryTerms, Y: np.ndarray, names: list[str], y_title: str, step: int, log: bool = False,
+                  right: tuple[np.ndarray, str] | None = None) -> dict:
+    """Lines of Y (N, m) against the step, one trace per column, with a marker at ``step``.
+
+    right: (mask (m,), title) puts the masked columns on a second y axis on the right
+    (prismatic joints' forces [N] beside revolute torques [N m]).
+    """
     k = list(range(len(terms)))
     hover = [f"t = {t:.3f} s" for t in terms.t]
     data = [
@@ -60,11 +65,18 @@ def series_figure(title: str, terms: TrajectoryTerms, Y: np.ndarray, names: list
     ]
     data[0]["text"] = hover  # the unified hover shows t once, from the first trace
     data.append(_marker_trace("y"))
+    if right is not None and np.any(right[0]) and not np.all(right[0]):
+        for j in np.flatnonzero(right[0]):
+            data[j]["yaxis"] = "y2"
+        data.append(_marker_trace("y2"))
     fig = {
         "data": data,
         "layout": {**LAYOUT, "title": {"text": title, "x": 0.02, "font": {"size": 13}}, "xaxis": _step_axis(terms),
                    "yaxis": {**AXIS, "title": {"text": y_title}, **({"type": "log"} if log else {})}, "shapes": []},
     }
+    if any(trace.get("yaxis") == "y2" for trace in data[:-1]):
+        fig["layout"]["yaxis2"] = {**AXIS, "title": {"text": right[1]}, "overlaying": "y", "side": "right", "showgrid": False}
+        fig["layout"]["margin"] = {**LAYOUT["margin"], "r": 56}
     return with_step(fig, step)
 
 
@@ -96,7 +108,8 @@ def with_step(fig: dict, step: int) -> dict:
 def torque_figure(robot: Robot, terms: TrajectoryTerms, step: int) -> dict:
     """Joint torques/forces tau (toolbox paper Figure 2)."""
     names = [f"{joint_symbol(robot, i)} [{_torque_unit(robot, i)}]" for i in range(robot.n)]
-    return series_figure("Joint torques / forces τ", terms, terms.tau, names, "τ [N m] · f [N]", step)
+    P = robot.chain.prismatic
+    return series_figure("Joint torques / forces τ", terms, terms.tau, names, "τ [N m]" if not P.all() else "f [N]", step, right=(P, "f [N] (prismatic)"))
 
 
 def vector_figure(robot: Robot, terms: TrajectoryTerms, field: str, step: int) -> dict:
@@ -104,13 +117,15 @@ def vector_figure(robot: Robot, terms: TrajectoryTerms, field: str, step: int) -
     titles = {"c": ("Coriolis / centrifugal vector c(q, q̇)", "c"), "g": ("Gravity vector g(q)", "g")}
     title, sym = titles[field]
     names = [f"{sym}{i + 1} [{_torque_unit(robot, i)}]" for i in range(robot.n)]
-    return series_figure(title, terms, getattr(terms, field), names, f"{sym} [N m] · [N]", step)
+    P = robot.chain.prismatic
+    return series_figure(title, terms, getattr(terms, field), names, f"{sym} [N m]" if not P.all() else f"{sym} [N]", step, right=(P, f"{sym} [N] (prismatic)"))
 
 
 def acceleration_figure(robot: Robot, terms: TrajectoryTerms, step: int) -> dict:
     """Joint accelerations qdd [rad/s^2 | m/s^2]."""
     names = [f"q̈{i + 1} [{'m/s²' if j.is_prismatic else 'rad/s²'}]" for i, j in enumerate(robot.joints)]
-    return series_figure("Joint accelerations q̈", terms, terms.qdd, names, "q̈ [rad/s²] · [m/s²]", step)
+    P = robot.chain.prismatic
+    return series_figure("Joint accelerations q̈", terms, terms.qdd, names, "q̈ [rad/s²]" if not P.all() else "q̈ [m/s²]", step, right=(P, "q̈ [m/s²] (prismatic)"))
 
 
 def mass_row_figure(robot: Robot, terms: TrajectoryTerms, row: int, step: int) -> dict:

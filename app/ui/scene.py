@@ -55,8 +55,8 @@ class RobotScene:
                 faces=np.asarray(mesh.faces, dtype=np.uint32),
                 color=visual.color,
                 opacity=opacity,
-                cast_shadow=opacity is None,
-                receive_shadow=opacity is None,
+                cast_shadow=False,
+                receive_shadow=False,
             )
         return nodes
 
@@ -108,4 +108,4 @@ def add_environment(scene: Any, size: float) -> None:
     extent = max(4.0, 4.0 * size)
     scene.add_grid("/ground", width=extent, height=extent, plane="xy", cell_size=0.1, section_size=0.5,
                    cell_color=(215, 215, 215), section_color=(160, 160, 160), shadow_opacity=0.2)
-    scene.configure_default_lights(enabled=True, cast_shadow=True)
+    scene.configure_default_lights(enabled=True, cast_shadow=False)  # shadows cost more than they teach in software WebGL

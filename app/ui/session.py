@@ -25,6 +25,7 @@ from app.robot_fields import RobotFileError
 from app.robots import joint_values, load_robot
 from app.trajectory import check_joint_values
 from app.ui.controls import Controls, add_joint_sliders, build_controls, to_user
+from app.ui.equations_tab import EquationsTab
 from app.ui.panels import DynamicsPanel, build_dynamics_panel
 from app.ui.run import Request, Run, compute
 from app.ui.scene import RobotScene, add_environment, frame_camera
@@ -53,10 +54,11 @@ class Session:
         self.on_run: list[Callable[[Run], None]] = []
         self.gui.set_panel_label("robodyn")
         self.gui.configure_theme(control_width="large", show_share_button=False, brand_color=(30, 90, 160))
-        self.controls: Controls = build_controls(self.gui, robot, method)
+        self.controls, self.robot_by_label = build_controls(self.gui, robot, method)
         self.gui.main_panel.dock_left()
         self.gui.main_panel.set_width(400)
         self.panel: DynamicsPanel = build_dynamics_panel(self.gui, robot.n)
+        self.equations = EquationsTab(self.gui, self.panel.equations_tab, self)
         add_environment(target.scene, 1.0)
         self.scene = RobotScene(target.scene, target.atomic, robot)
         self._apply_toggles()
@@ -115,10 +117,15 @@ class Session:
     def _worker_error(self, exc: BaseException) -> None:
         self.notify("Computation failed", f"{type(exc).__name__}: {exc}")
 
+    def computer_idle(self) -> bool:
+        """No run being computed or waiting (tests wait for this)."""
+        return self.computer.idle and self.viewer.idle
+
     def close(self) -> None:
         """Free the session: stop playback and the workers (the tab has closed)."""
         self.closed = True
         self.playing = False
+        self.equations.stop(None)
         self.computer.close()
         self.viewer.close()
 
@@ -195,11 +202,12 @@ class Session:
         self.submit()
 
     def _on_robot(self, event: Any) -> None:
-        name = str(self.controls.robot.value)
+        label = str(self.controls.robot.value)
         try:
-            robot = load_robot(name)
+            robot = load_robot(self.robot_by_label.get(label, label))
         except RobotFileError:
-            self.quietly(lambda: setattr(self.controls.robot, "value", self.robot.name))
+            previous = next(k for k, v in self.robot_by_label.items() if v == self.robot.name)
+            self.quietly(lambda: setattr(self.controls.robot, "value", previous))
             raise
         with self._lock:
             self.playing = False
@@ -208,6 +216,7 @@ class Session:
             self.scene = RobotScene(self.target.scene, self.target.atomic, robot)
         self._apply_toggles()
         self._frame_camera()
+        self.equations.set_robot(robot)
         self._load_inputs(robot)
         self.submit()
 

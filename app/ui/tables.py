@@ -16,8 +16,8 @@ from app.dynamics.terms import TrajectoryTerms
 from app.robot import Robot
 
 STYLE = (
-    "<style>.rd-table{border-collapse:collapse;font:11px/1.35 ui-monospace,Menlo,Consolas,monospace;width:100%}"
-    ".rd-table th,.rd-table td{padding:1px 5px;text-align:right;border-bottom:1px solid #eee;white-space:nowrap}"
+    "<style>.rd-table{border-collapse:collapse;font:10.5px/1.3 ui-monospace,Menlo,Consolas,monospace;width:100%}"
+    ".rd-table th,.rd-table td{padding:1px 3px;text-align:right;border-bottom:1px solid #eee;white-space:nowrap}"
     ".rd-table th{background:#f4f6f8;font-weight:600}.rd-table td.l,.rd-table th.l{text-align:left}"
     ".rd-table td.d{font-weight:700;background:#eef4ff}.rd-cap{font:600 12px sans-serif;margin:6px 0 2px}"
     ".rd-warn{color:#b45309;font:12px sans-serif}</style>"

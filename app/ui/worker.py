@@ -26,6 +26,7 @@ class LatestWorker:
         self._has_pending = False
         self._cond = threading.Condition()
         self._closed = False
+        self._busy = False
         self.dropped = 0
         self._thread = threading.Thread(target=self._loop, name=name, daemon=True)
         self._thread.start()
@@ -37,6 +38,12 @@ class LatestWorker:
                 self.dropped += 1
             self._pending, self._has_pending = item, True
             self._cond.notify()
+
+    @property
+    def idle(self) -> bool:
+        """Nothing running and nothing waiting."""
+        with self._cond:
+            return not self._busy and not self._has_pending
 
     def close(self) -> None:
         """Stop after the current job; waiting items are dropped."""
@@ -52,8 +59,12 @@ class LatestWorker:
                 if self._closed:
                     return
                 item, self._pending, self._has_pending = self._pending, None, False
+                self._busy = True
             try:
                 self._job(item)
             except Exception as exc:  # noqa: BLE001 - reported to the session, never fatal
                 log.exception("background job failed")
                 self._on_error(exc)
+            finally:
+                with self._cond:
+                    self._busy = False
