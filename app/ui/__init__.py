@@ -1,0 +1,1 @@
+"""The viser web app: server, scene, panels and the meshes it draws."""
