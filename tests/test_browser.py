@@ -99,7 +99,7 @@ def test_every_robot_renders_a_solid_arm_and_a_torque_plot(tab: Tab, name: str) 
     assert wait_for_pixels(tab, 0.01), f"{name}: the 3D view looks blank"
     traces = tab.page.evaluate("""() => {
         const p = [...document.querySelectorAll('.js-plotly-plot')].find(p => String(p.layout.title.text).startsWith('Joint torques'));
-        return p ? p.data.filter(t => t.mode === 'lines+markers').length : 0; }""")
+        return p ? p.data.filter(t => t.meta !== 'step').length : 0; }""")
     assert traces == session.robot.n
 
 

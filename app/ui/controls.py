@@ -16,6 +16,7 @@ from app.dynamics.api import METHOD_TITLES
 from app.robot import Robot
 from app.robots import load_robot, robot_names
 
+COLOURS = {"per link (as in the plots)": True, "as in the robot file": False}
 PROFILES = {"cubic": "cubic (zero end velocity)", "quintic": "quintic (zero end velocity and acceleration)", "linear": "linear (constant velocity)"}
 
 
@@ -94,6 +95,7 @@ class Controls:
     show_frames: Any
     show_coms: Any
     show_ghost: Any
+    colors: Any
     download_csv: Any
     download_json: Any
     download_urdf: Any
@@ -134,12 +136,14 @@ def build_controls(gui: Any, robot: Robot, method: str) -> tuple[Controls, dict[
         show_frames = gui.add_checkbox("Link frames", initial_value=False)
         show_coms = gui.add_checkbox("Centres of mass", initial_value=False)
         show_ghost = gui.add_checkbox("Goal ghost", initial_value=True)
+        colors = gui.add_dropdown("Link colours", options=list(COLOURS), initial_value=next(iter(COLOURS)),
+                                  hint="per link: link i has the colour of joint i's curves in the plots")
     with gui.add_folder("Export", expand_by_default=False):
         download_csv = gui.add_button("Download run (CSV)")
         download_json = gui.add_button("Download run (JSON)")
         download_urdf = gui.add_button("Download robot (URDF)")
     status = gui.add_markdown("")
     controls = Controls(robot_h, info, method_h, initial, goal, q0_text, q1_text, apply_text, profile, duration, steps, live, update,
-                    step, play, loop, speed, show_frames, show_coms, show_ghost, download_csv, download_json, download_urdf,
+                    step, play, loop, speed, show_frames, show_coms, show_ghost, colors, download_csv, download_json, download_urdf,
                         agreement, status)
     return controls, {label: name for name, label in labels.items()}

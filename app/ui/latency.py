@@ -1,8 +1,9 @@
 """Slider-to-plot latency in a real browser, beside a minimal viser echo page (``robodyn bench --latency``).
 
-One change = type a new goal value into joint 1's number box (as a user
-does), then wait until the page shows the torque plot AND the numeric table
-of the resulting run.  The echo page has the same kind of slider and shows
+One change = on a settled page (no long task, such as a software-WebGL
+frame, in the last 300 ms), type a new goal value into joint 1's number box
+(as a user does), then wait until the page shows the torque plot AND the
+numeric table of the resulting run.  The echo page has the same kind of slider and shows
 the value back in an HTML element; its latency is the floor set by the
 browser, the websocket and Playwright.  Changes alternate between the two
 pages so both see the same machine load.
@@ -27,6 +28,10 @@ RUN_JS = """(prev) => {
   return a > prev && b > prev ? Math.min(a, b) : 0;
 }"""
 ECHO_JS = "(v) => document.querySelector('[data-echo]')?.dataset.echo === v"
+OBSERVE_JS = """() => { window.__robodynLongTask = performance.now();
+  new PerformanceObserver(l => l.getEntries().forEach(e => { window.__robodynLongTask = e.startTime + e.duration; }))
+    .observe({entryTypes: ['longtask']}); }"""
+QUIET_JS = "(ms) => performance.now() - window.__robodynLongTask > ms"
 
 
 @dataclass(frozen=True)
@@ -61,7 +66,13 @@ def _box(page, uuid: str):
     return page.locator(f'[id="{uuid}"]').locator("xpath=..").locator("input.mantine-NumberInput-input")
 
 
+def _settle(page, quiet_ms: float = 300.0) -> None:
+    """Wait until the page has had no long task (e.g. a 3D frame) for ``quiet_ms``: each change starts on a settled page."""
+    page.wait_for_function(QUIET_JS, arg=quiet_ms, polling=50, timeout=30000)
+
+
 def _timed(page, box, value: float, script: str, arg) -> float:
+    _settle(page)
     t0 = time.perf_counter()
     box.fill(f"{value:g}")
     page.wait_for_function(script, arg=arg, polling="raf", timeout=30000)
@@ -85,6 +96,8 @@ def measure(changes: int = 50, robot: str = "NS", chromium: str | None = None) -
             page_echo.goto(echo_url)
             session = _session(app)
             page_echo.wait_for_selector("[data-echo]")
+            for page in (page_app, page_echo):
+                page.evaluate(OBSERVE_JS)
             echo_box = page_echo.locator("input.mantine-NumberInput-input").first
             app_box = _box(page_app, session.controls.goal.sliders[0]._impl.uuid)
             app_ms, echo_ms = [], []

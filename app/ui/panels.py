@@ -8,6 +8,7 @@ moves the current-step markers and refreshes the per-step tables.
 from __future__ import annotations
 
 import json
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -51,8 +52,9 @@ class DynamicsPanel:
     equations_tab: Any
     base: dict[str, dict] = field(default_factory=dict)
 
-    def show_run(self, run: Run, step: int) -> None:
-        """Every figure and table for a new run; the torque plot and the numbers go out first."""
+    def show_run(self, run: Run, step: int, first_done: Callable[[], None]) -> None:
+        """Every figure and table for a new run: the numbers and the torque plot first, then
+        ``first_done()`` (the session sends them off), then the other plots."""
         robot, terms = run.robot, run.terms
         row = self.row_index()
         self.numbers.content = tables.numeric_values(robot, terms, step, run.id)
@@ -61,6 +63,8 @@ class DynamicsPanel:
             figure["layout"]["meta"] = {"run": run.id}
             self.base[kind] = figure
             self.plots[kind].figure = PlotlyJSON(figure)
+            if kind == "torque":
+                first_done()
         self.mass_table.content = tables.mass_matrix_values(terms, step)
 
     def show_step(self, run: Run, step: int) -> None:

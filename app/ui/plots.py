@@ -16,8 +16,9 @@ import numpy as np
 
 from app.dynamics.terms import TrajectoryTerms
 from app.robot import Robot
+from app.ui.palette import LINK_HEX
 
-PALETTE = ("#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#17becf")
+PALETTE = LINK_HEX
 NEAR_SINGULAR = 1e3
 LAYOUT = {
     "margin": {"l": 56, "r": 12, "t": 34, "b": 40},
@@ -59,8 +60,8 @@ def series_figure(title: str, terms: TrajectoryTerms, Y: np.ndarray, names: list
     k = list(range(len(terms)))
     hover = [f"t = {t:.3f} s" for t in terms.t]
     data = [
-        {"type": "scatter", "mode": "lines+markers", "x": k, "y": _round(Y[:, j]), "name": names[j],
-         "line": {"color": PALETTE[j % len(PALETTE)], "width": 2}, "marker": {"size": 3}}
+        {"type": "scatter", "mode": "lines", "x": k, "y": _round(Y[:, j]), "name": names[j],
+         "line": {"color": PALETTE[j % len(PALETTE)], "width": 2}}
         for j in range(Y.shape[1])
     ]
     data[0]["text"] = hover  # the unified hover shows t once, from the first trace

@@ -1,4 +1,4 @@
-"""One computed run for the app: the trajectory, every term by the chosen method,
+"""One computed run for the app: the trajectory and every term by the chosen method,
 and how far the other two methods are from it (no GUI code here)."""
 
 from __future__ import annotations
@@ -30,18 +30,12 @@ class Request:
 
 @dataclass(frozen=True, eq=False)
 class Run:
-    """A finished computation: id (increasing per session), the request, trajectory, terms and agreement.
-
-    agreement: other method -> largest relative difference over every
-    compared quantity and sample (each quantity scaled by its own largest entry).
-    """
+    """A finished computation: id (increasing per session), the request, its trajectory and terms."""
 
     id: int
     request: Request
     traj: Trajectory
     terms: TrajectoryTerms
-    agreement: dict[str, float]
-
     @property
     def robot(self) -> Robot:
         return self.request.robot
@@ -61,12 +55,14 @@ def relative_difference(a: TrajectoryTerms, b: TrajectoryTerms) -> float:
 
 
 def compute(request: Request, run_id: int) -> Run:
-    """Trajectory and terms by the requested method; the other two methods for the agreement readout."""
+    """Trajectory and terms by the requested method (agreement still empty: see :func:`agreement`)."""
     traj = trajectory(request.robot, request.q0, request.q1, request.steps, request.duration, request.profile)
     terms = analyze_trajectory(request.robot, traj, method=request.method)
-    agreement = {
-        other: relative_difference(analyze_trajectory(request.robot, traj, method=other), terms)
-        for other in METHODS
-        if other != request.method
-    }
-    return Run(id=run_id, request=request, traj=traj, terms=terms, agreement=agreement)
+    return Run(id=run_id, request=request, traj=traj, terms=terms)
+
+
+def agreement(run: Run) -> dict[str, float]:
+    """Other method -> largest relative difference from the run's terms over every compared quantity and
+    sample, each quantity scaled by its own largest entry (computed after the run is on screen)."""
+    robot, traj, terms = run.robot, run.traj, run.terms
+    return {other: relative_difference(analyze_trajectory(robot, traj, method=other), terms) for other in METHODS if other != run.request.method}

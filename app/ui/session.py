@@ -24,16 +24,17 @@ from app.robot import Robot
 from app.robot_fields import RobotFileError
 from app.robots import joint_values, load_robot
 from app.trajectory import check_joint_values
-from app.ui.controls import Controls, add_joint_sliders, build_controls, to_user
+from app.ui.controls import COLOURS, Controls, add_joint_sliders, build_controls, to_user
 from app.ui.equations_tab import EquationsTab
 from app.ui.panels import DynamicsPanel, build_dynamics_panel
-from app.ui.run import Request, Run, compute
+from app.ui.run import Request, Run, agreement, compute
 from app.ui.scene import RobotScene, add_environment, frame_camera
 from app.ui.session_io import describe_robot, download_run, download_urdf, format_agreement
 from app.ui.worker import LatestWorker
 
 log = logging.getLogger(__name__)
 METHOD_BY_TITLE = {title: key for key, title in METHOD_TITLES.items()}
+POSE_DELAY = 0.04
 
 
 class Session:
@@ -105,6 +106,17 @@ class Session:
         except Exception:  # noqa: BLE001 - a closing tab cannot be notified; the log has it
             log.warning("could not notify: %s: %s", title, body)
 
+    def _new_scene(self, robot: Robot) -> None:
+        """Replace the 3D robot (another robot, or other colours), keeping toggles and the shown step."""
+        with self._lock:
+            self.scene.remove()
+            self.scene = RobotScene(self.target.scene, self.target.atomic, robot, per_link_colors=COLOURS[str(self.controls.colors.value)])
+        self._apply_toggles()
+        run = self.run
+        if run is not None and run.robot is robot:
+            self.scene.set_pose(run.traj.q[min(self.step, len(run.traj.q) - 1)])
+            self.scene.set_ghost(run.traj.q[-1])
+
     def _apply_toggles(self) -> None:
         c = self.controls
         self.scene.show(frames=c.show_frames.value, coms=c.show_coms.value, ghost=c.show_ghost.value)
@@ -112,7 +124,7 @@ class Session:
     def _frame_camera(self) -> None:
         camera = getattr(self.target, "camera", None) or getattr(self.target, "initial_camera", None)
         if camera is not None:
-            frame_camera(camera, self.scene.size)
+            frame_camera(camera, self.scene.center, self.scene.size)
 
     def _worker_error(self, exc: BaseException) -> None:
         self.notify("Computation failed", f"{type(exc).__name__}: {exc}")
@@ -143,6 +155,7 @@ class Session:
         c.show_frames.on_update(self.guarded(lambda e: self.scene.show(frames=c.show_frames.value)))
         c.show_coms.on_update(self.guarded(lambda e: self.scene.show(coms=c.show_coms.value)))
         c.show_ghost.on_update(self.guarded(lambda e: self.scene.show(ghost=c.show_ghost.value)))
+        c.colors.on_update(self.guarded(lambda e: self._new_scene(self.robot)))
         c.download_csv.on_click(self.guarded(lambda e: download_run(self, e.client, "csv")))
         c.download_json.on_click(self.guarded(lambda e: download_run(self, e.client, "json")))
         c.download_urdf.on_click(self.guarded(lambda e: download_urdf(self, e.client)))
@@ -211,10 +224,8 @@ class Session:
             raise
         with self._lock:
             self.playing = False
-            self.scene.remove()
             self.robot, self.q0, self.q1 = robot, robot.pose("home"), robot.pose("goal")
-            self.scene = RobotScene(self.target.scene, self.target.atomic, robot)
-        self._apply_toggles()
+        self._new_scene(robot)
         self._frame_camera()
         self.equations.set_robot(robot)
         self._load_inputs(robot)
@@ -261,10 +272,26 @@ class Session:
             self.run = run
             last = len(run.traj.t) - 1
             self.step = min(self.step, last) if self.playing else last
-        self.panel.show_run(run, self.step)
-        self.scene.set_pose(run.traj.q[self.step])
-        self.scene.set_ghost(run.traj.q[-1])
+        self.panel.show_run(run, self.step, first_done=self.target.flush)
         self._after_run(run, last)
+        self._then_pose(run.traj.q[self.step], run.traj.q[-1])
+        difference = agreement(run)
+        if self.run is run:
+            self.controls.agreement.content = format_agreement(difference)
+
+    def _then_pose(self, q: np.ndarray, ghost: np.ndarray | None = None) -> None:
+        """Send the GUI batch now and the poses a moment later.
+
+        viser's client applies a GUI-only batch on arrival, but a batch with
+        scene poses waits for (and triggers) 3D frames, which software WebGL
+        draws slowly; so the numbers and plots go first and the arm follows
+        POSE_DELAY seconds later.
+        """
+        self.target.flush()
+        time.sleep(POSE_DELAY)
+        self.scene.set_pose(q)
+        if ghost is not None:
+            self.scene.set_ghost(ghost)
 
     def _after_run(self, run: Run, last: int) -> None:
         c = self.controls
@@ -272,7 +299,6 @@ class Session:
         def update() -> None:
             c.step.max = last
             c.step.value = self.step
-            c.agreement.content = format_agreement(run)
             c.status.content = (f"<small>run {run.id} · {run.robot.name} · {METHOD_TITLES[run.request.method]} · "
                                 f"{last + 1} samples · computed in {self.compute_seconds * 1e3:.1f} ms</small>")
 
@@ -295,8 +321,8 @@ class Session:
             return
         step = int(np.clip(step, 0, len(run.traj.t) - 1))
         self.step = step
-        self.scene.set_pose(run.traj.q[step])
         self.panel.show_step(run, step)
+        self._then_pose(run.traj.q[step])
 
     def _play_loop(self) -> None:
         while not self.closed:

@@ -25,10 +25,10 @@ def describe_robot(robot: Robot) -> str:
     return "\n".join(lines)
 
 
-def format_agreement(run: Run) -> str:
+def format_agreement(agreement: dict[str, float]) -> str:
     """Largest relative difference of the chosen method from the other two."""
-    parts = [f"{METHOD_TITLES[m].split(' (')[0]} {d:.1e}" for m, d in run.agreement.items()]
-    ok = all(d < 1e-9 for d in run.agreement.values())
+    parts = [f"{METHOD_TITLES[m].split(' (')[0]} {d:.1e}" for m, d in agreement.items()]
+    ok = all(d < 1e-9 for d in agreement.values())
     mark = "✓" if ok else "⚠"
     return f"<small>{mark} agreement (max relative difference over τ, M, c, g, C, K, P, ẍ, F): {', '.join(parts)}</small>"
 
