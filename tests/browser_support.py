@@ -47,6 +47,17 @@ class Tab:
         box = element.locator("xpath=..").locator("input.mantine-NumberInput-input")
         return box if box.count() else element
 
+    def text_box(self, handle: Any) -> Any:
+        """The input of a viser text field (it has no id): the one showing the handle's current value."""
+        marker = f"rd-{handle._impl.uuid}"
+        found = self.page.evaluate(
+            """([value, marker]) => { const el = [...document.querySelectorAll('input')].find(i => i.value === value);
+                 if (el) el.dataset.robodyn = marker; return !!el; }""",
+            [str(handle.value), marker],
+        )
+        assert found, f"no input shows {handle.value!r}"
+        return self.page.locator(f'[data-robodyn="{marker}"]')
+
     def set_number(self, handle: Any, value: float) -> None:
         """Type ``value`` into the number box of ``handle`` as a user would (one input event)."""
         box = self.number_box(handle)

@@ -179,7 +179,7 @@ def test_bad_values_are_rejected_with_a_message_and_the_state_kept(tab: Tab) -> 
     page, session = tab.page, tab.session
     page.get_by_text("Edit boxes", exact=True).click()
     q1, run = session.q1.copy(), session.run.id
-    goal_box = page.locator(f'[id="{session.controls.q1_text._impl.uuid}"]')
+    goal_box = tab.text_box(session.controls.q1_text)
     goal_box.fill("150, 45, abc, 85, 25, 120")
     page.get_by_role("button", name="Apply edit boxes").click()
     page.get_by_text("'abc' is not a number").wait_for(timeout=10000)

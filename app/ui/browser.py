@@ -29,11 +29,13 @@ class NoChromium(FileNotFoundError):
 
 def find_chromium(path: str | None = None) -> str:
     """Path of a Chromium binary: ``path``, $ROBODYN_CHROMIUM, /usr/bin/chromium, or one on PATH."""
-    for candidate in (path, os.environ.get("ROBODYN_CHROMIUM"), *CANDIDATES, shutil.which("chromium")):
+    if path:
+        if Path(path).is_file() and os.access(path, os.X_OK):
+            return path
+        raise NoChromium(f"no Chromium executable at {path}")
+    for candidate in (os.environ.get("ROBODYN_CHROMIUM"), *CANDIDATES, shutil.which("chromium")):
         if candidate and Path(candidate).is_file() and os.access(candidate, os.X_OK):
             return candidate
-    if path:
-        raise NoChromium(f"no Chromium executable at {path}")
     raise NoChromium("no Chromium found: install it (apt-get install -y chromium) or pass --chromium PATH")
 
 

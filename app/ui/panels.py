@@ -101,7 +101,7 @@ def _empty() -> PlotlyJSON:
     return PlotlyJSON({"data": [], "layout": {"margin": {"l": 20, "r": 10, "t": 20, "b": 20}}})
 
 
-def build_dynamics_panel(gui: Any, n: int) -> DynamicsPanel:
+def build_dynamics_panel(gui: Any, n: int, width: int = 600) -> DynamicsPanel:
     """A right-docked panel with the plot tabs and the equations tab, and the numeric values docked below it
     (always in view, like the paper's Num. Val. window beside its plots)."""
     panel = gui.add_panel()
@@ -118,7 +118,7 @@ def build_dynamics_panel(gui: Any, n: int) -> DynamicsPanel:
                 mass_table = gui.add_html("")
     equations_tab = panel.add_tab("Equations")
     panel.dock_right()
-    panel.set_width(600)
+    panel.set_width(width)
     values = gui.add_panel()
     with values.add_tab("Num. Val."):
         numbers = gui.add_html("")

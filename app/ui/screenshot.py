@@ -70,11 +70,11 @@ def take_screenshot(robot_name: str, out: str | Path, step: int | None = None, p
             page.goto(app.url)
             session = _wait_for_session(app)
             browser.wait_for_plots(page, session.run.id)
+            browser.dismiss_notifications(page)
             if step is not None:
                 session.show_step_now(step)
             if label is not None:
                 page.get_by_role("tab", name=label, exact=True).click()
-            browser.dismiss_notifications(page)
             browser.wait_for_scene(page)
             time.sleep(1.0)
             page.screenshot(path=str(out))

@@ -56,9 +56,10 @@ class Session:
         self.gui.set_panel_label("robodyn")
         self.gui.configure_theme(control_width="large", show_share_button=False, brand_color=(30, 90, 160))
         self.controls, self.robot_by_label = build_controls(self.gui, robot, method)
+        left, right = panel_widths(target)
         self.gui.main_panel.dock_left()
-        self.gui.main_panel.set_width(400)
-        self.panel: DynamicsPanel = build_dynamics_panel(self.gui, robot.n)
+        self.gui.main_panel.set_width(left)
+        self.panel: DynamicsPanel = build_dynamics_panel(self.gui, robot.n, right)
         self.equations = EquationsTab(self.gui, self.panel.equations_tab, self)
         add_environment(target.scene, 1.0)
         self.scene = RobotScene(target.scene, target.atomic, robot)
@@ -343,6 +344,13 @@ class Session:
             self.step = nxt
             self.quietly(lambda: setattr(self.controls.step, "value", nxt))
             self.viewer.submit(nxt)
+
+
+def panel_widths(target: Any) -> tuple[int, int]:
+    """Widths [px] of the control and dynamics panels for the tab's window (what its camera reports)."""
+    camera = getattr(target, "camera", None)
+    width = getattr(camera, "image_width", 0) or 1600
+    return int(np.clip(0.25 * width, 300, 400)), int(np.clip(0.375 * width, 380, 600))
 
 
 def _numbers(text: str, box: str) -> list[float]:
