@@ -227,3 +227,41 @@ def test_screenshot_without_chromium_is_one_clear_error(tmp_path: Path) -> None:
                             capture_output=True, text=True, cwd=ROOT, timeout=60)
     assert result.returncode == 2 and "no Chromium executable at /nonexistent/chromium" in result.stderr
     assert "Traceback" not in result.stderr
+
+
+def test_a_bad_trajectory_setting_is_rejected_and_reverted(tab: Tab) -> None:
+    steps = tab.session.controls.steps
+    run = tab.session.run.id
+    tab.set_number(steps, 0)
+    tab.page.get_by_text("Steps must be a whole number from 1 to 500, got 0").wait_for(timeout=10000)
+    time.sleep(0.5)
+    assert steps.value == 30 and tab.session.run.id == run
+
+
+def test_equations_panel_shows_mathematics_for_every_library_robot(tab: Tab) -> None:
+    """Derive (first three joints) in the browser for each library robot; MathML appears, with op counts."""
+    session, page = tab.session, tab.page
+    tab.click_tab("Equations")
+    for name in robodyn.robot_names():
+        if name != session.robot.name:
+            before = session.run.id
+            tab.choose(session.controls.robot, next(k for k, v in session.robot_by_label.items() if v == name))
+            tab.wait_for_new_run(before)
+        page.get_by_role("button", name="Derive equations").click()
+        page.wait_for_function("(name) => { const e = document.querySelector('[data-equations]');"
+                               " return e && e.querySelector('math mtable') && document.body.innerText.includes(name + ', '); }",
+                               arg=name, timeout=120000)
+        text = page.locator("[data-equations]").locator("xpath=..").inner_text()
+        assert "multiplications" in text and "additions" in text, name
+        assert page.locator("[data-equations] math msub").count() > 0, f"{name}: no subscripted symbols rendered"
+
+
+def test_a_derivation_can_be_cancelled(tab: Tab) -> None:
+    session, page = tab.session, tab.page
+    tab.click_tab("Equations")
+    session.equations.joints.value = session.equations.joints.options[-1]
+    session.equations.parameters.value = list(session.equations.parameters.options)[1]
+    page.get_by_role("button", name="Derive equations").click()
+    page.get_by_role("button", name="Cancel").click()
+    page.get_by_text("cancelled", exact=True).wait_for(timeout=20000)
+    assert session.equations.job is None and session.equations.result is None

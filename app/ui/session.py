@@ -233,11 +233,17 @@ class Session:
         self.submit()
 
     def _on_trajectory(self, event: Any) -> None:
-        steps, duration = self.controls.steps.value, self.controls.duration.value
-        if not float(steps).is_integer() or steps < 1:
-            raise ValueError(f"Steps must be a whole number >= 1, got {steps}")
-        if not duration > 0:
-            raise ValueError(f"Duration must be positive, got {duration} s")
+        c = self.controls
+        steps, duration = c.steps.value, c.duration.value
+        problem = None
+        if not isinstance(steps, (int, float)) or not float(steps).is_integer() or not 1 <= steps <= 500:
+            problem = f"Steps must be a whole number from 1 to 500, got {steps}"
+        elif not isinstance(duration, (int, float)) or not 0.1 <= duration <= 60.0:
+            problem = f"Duration must be from 0.1 to 60 s, got {duration}"
+        if problem:
+            last = self.run.request if self.run else None
+            self.quietly(lambda: (setattr(c.steps, "value", last.steps if last else 30), setattr(c.duration, "value", last.duration if last else 2.0)))
+            raise ValueError(problem + "; kept the last valid value")
         self.submit()
 
     def _on_mass_row(self, event: Any) -> None:
