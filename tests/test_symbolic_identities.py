@@ -74,8 +74,7 @@ def test_newton_euler_equals_lagrange_euler_random_3dof_numerically() -> None:
 @pytest.mark.parametrize("name,k", [("puma560", 3), ("NS", 3), ("stanford", 4)])
 def test_first_k_joints_are_the_arm_without_its_last_links(name: str, k: int) -> None:
     """joints=k equals the numeric Newton-Euler of the chain with links k+1.. massless (their effect removed)."""
-    if name not in robot_names():
-        pytest.skip(f"{name} not in the library")
+    assert name in robot_names(), f"{name} must be in the library"
     robot = load_robot(name)
     chain = robot.chain
     light = dataclasses.replace(chain, mass=np.where(np.arange(robot.n) < k, chain.mass, 0.0), inertia=chain.inertia * (np.arange(robot.n) < k)[:, None, None])
@@ -87,8 +86,7 @@ def test_first_k_joints_are_the_arm_without_its_last_links(name: str, k: int) ->
 
 def test_puma560_symbolic_inverse_dynamics_within_the_sympybotics_anchor() -> None:
     """Operation counts (deterministic) of the 6-DOF PUMA 560, symbolic inertial parameters: <= 515 mult, <= 472 add."""
-    if "puma560" not in robot_names():
-        pytest.skip("puma560 not in the library")
+    assert "puma560" in robot_names()
     ops = derived("puma560", parameters="symbolic").ops
     assert ops.multiplications <= 515 and ops.additions <= 472
     assert ops.trig <= 12
