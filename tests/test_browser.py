@@ -265,3 +265,47 @@ def test_a_derivation_can_be_cancelled(tab: Tab) -> None:
     page.get_by_role("button", name="Cancel").click()
     page.get_by_text("cancelled", exact=True).wait_for(timeout=20000)
     assert session.equations.job is None and session.equations.result is None
+
+
+def test_dragging_a_goal_slider_computes_and_shows_the_last_value(tab: Tab) -> None:
+    """A real mouse drag sends many values; the latest one is computed and shown, overtaken ones are dropped."""
+    session, page = tab.session, tab.page
+    slider = session.controls.goal.sliders[0]
+    track = page.locator(f'[id="{slider._impl.uuid}"]')
+    box = track.bounding_box()
+    before_run, before_png = session.run.id, tab.canvas_png()
+    y = box["y"] + box["height"] / 2
+    page.mouse.move(box["x"] + box["width"] * 0.9, y)
+    page.mouse.down()
+    for k in range(40):
+        page.mouse.move(box["x"] + box["width"] * (0.9 - 0.015 * k), y)
+    page.mouse.up()
+    tab.wait_for_new_run(before_run)
+    tab.wait_for_idle_run()
+    shown = float(tab.number_box(slider).input_value())
+    assert np.isclose(np.rad2deg(session.q1[0]), shown), "the last dragged value is the one computed"
+    assert np.isclose(np.rad2deg(session.run.traj.q[-1, 0]), shown)
+    assert session.run.id > before_run
+    assert changed_fraction(before_png, tab.canvas_png()) > 0.002, "the arm moved"
+
+
+def test_shared_lecture_mode_shows_one_session_in_every_browser(chrome) -> None:
+    from app.ui.server import start_app
+
+    app = start_app("NS", port=0, shared=True)
+    try:
+        session = app.sessions[-1]
+        pages = [chrome.new_page(viewport={"width": 1600, "height": 1000}) for _ in range(2)]
+        for page in pages:
+            page.goto(app.url)
+            page.wait_for_selector("[data-run]", timeout=30000)
+        teacher, student = (Tab(page=p, session=session) for p in pages)
+        before = session.run.id
+        teacher.set_number(session.controls.goal.sliders[0], 60)
+        student.wait_for_new_run(before)
+        assert np.isclose(np.rad2deg(session.q1[0]), 60)
+        assert teacher.runs_shown() == student.runs_shown()
+    finally:
+        for page in pages:
+            page.close()
+        app.stop()
