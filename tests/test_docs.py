@@ -9,7 +9,7 @@ ROOT = Path(__file__).resolve().parent.parent
 
 
 def readme_commands() -> list[str]:
-    block = re.search(r"```bash\n(.*?)```", (ROOT / "README.md").read_text(), re.S)
+    block = re.match(r"```bash\n(.*?)```", (ROOT / "README.md").read_text(), re.S)
     assert block, "README.md must start with a bash block of two commands"
     return [line.split("#")[0].strip() for line in block.group(1).strip().splitlines()]
 

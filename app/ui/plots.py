@@ -19,6 +19,7 @@ from app.robot import Robot
 from app.ui.palette import LINK_HEX
 
 PALETTE = LINK_HEX
+EIGEN_COLORS = ("#440154", "#414487", "#2a788e", "#22a884", "#7ad151", "#d2b21f", "#fd8d3c", "#b30000")  # ascending, not per joint
 NEAR_SINGULAR = 1e3
 LAYOUT = {
     "margin": {"l": 56, "r": 12, "t": 34, "b": 40},
@@ -51,7 +52,7 @@ def _step_axis(terms: TrajectoryTerms) -> dict:
 
 
 def series_figure(title: str, terms: TrajectoryTerms, Y: np.ndarray, names: list[str], y_title: str, step: int, log: bool = False,
-                  right: tuple[np.ndarray, str] | None = None) -> dict:
+                  right: tuple[np.ndarray, str] | None = None, colors: tuple[str, ...] = PALETTE) -> dict:
     """Lines of Y (N, m) against the step, one trace per column, with a marker at ``step``.
 
     right: (mask (m,), title) puts the masked columns on a second y axis on the right
@@ -61,7 +62,7 @@ def series_figure(title: str, terms: TrajectoryTerms, Y: np.ndarray, names: list
     hover = [f"t = {t:.3f} s" for t in terms.t]
     data = [
         {"type": "scatter", "mode": "lines", "x": k, "y": _round(Y[:, j]), "name": names[j],
-         "line": {"color": PALETTE[j % len(PALETTE)], "width": 2}}
+         "line": {"color": colors[j % len(colors)], "width": 2}}
         for j in range(Y.shape[1])
     ]
     data[0]["text"] = hover  # the unified hover shows t once, from the first trace
@@ -138,7 +139,8 @@ def mass_row_figure(robot: Robot, terms: TrajectoryTerms, row: int, step: int) -
 def eigen_figure(robot: Robot, terms: TrajectoryTerms, step: int) -> dict:
     """Eigenvalues of M, ascending, on a log axis (toolbox paper Figure 5): all > 0."""
     names = [f"eig{i + 1}" for i in range(robot.n)]
-    return series_figure("Eigenvalues of the mass matrix (all > 0: M is positive definite)", terms, terms.eig, names, "λ(M), log scale", step, log=True)
+    return series_figure("Eigenvalues of the mass matrix (all > 0: M is positive definite)", terms, terms.eig, names, "λ(M), log scale", step,
+                         log=True, colors=EIGEN_COLORS)
 
 
 def energy_figure(terms: TrajectoryTerms, step: int) -> dict:

@@ -39,13 +39,16 @@ def display_transform(robot: Robot) -> np.ndarray:
 
 
 def visual_bounds(robot: Robot, visuals: list, T_display: np.ndarray) -> tuple[np.ndarray, float]:
-    """Centre (3,) and radius [m] of the robot's solids at its home pose, in the displayed world."""
-    T = T_display[None] @ link_frames(robot, robot.pose("home") if "home" in robot.poses else np.clip(np.zeros(robot.n), robot.lower, robot.upper))
+    """Centre (3,) and radius [m] of the robot's solids at its home and goal poses, in the displayed world."""
+    rest = np.clip(np.zeros(robot.n), robot.lower, robot.upper)
+    poses = [robot.poses.get("home", rest), robot.poses.get("goal", rest)]
     corners = []
-    for v in visuals:
-        lo, hi = v.mesh.bounds
-        box = np.array([[x, y, z, 1.0] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])
-        corners.append(box @ T[v.link].T)
+    for q in poses:
+        T = T_display[None] @ link_frames(robot, q)
+        for v in visuals:
+            lo, hi = v.mesh.bounds
+            box = np.array([[x, y, z, 1.0] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])
+            corners.append(box @ T[v.link].T)
     points = np.concatenate(corners)[:, :3]
     lo, hi = points.min(axis=0), points.max(axis=0)
     return (lo + hi) / 2.0, max(float(np.linalg.norm(hi - lo)) / 2.0, 0.2)
