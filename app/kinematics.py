@@ -90,10 +90,10 @@ def com_positions(frames: Frames, com: np.ndarray) -> np.ndarray:
     return frames.o + np.einsum("bnij,nj->bni", frames.R, com)
 
 
-def jacobian_at(frames: Frames, prismatic: np.ndarray, p: np.ndarray, upto: int | None = None) -> np.ndarray:
-    """(N, 6, n) geometric Jacobian of the point p (N, 3) carried by link ``upto`` (default last).
+def jacobian_at(frames: Frames, prismatic: np.ndarray, p: np.ndarray) -> np.ndarray:
+    """(N, 6, n) geometric Jacobian of the point p (N, 3) carried by the last link.
 
-    Column j <= upto: revolute [z_j x (p - o_j); z_j], prismatic [z_j; 0]; later columns 0.
+    Column j: revolute [z_j x (p - o_j); z_j], prismatic [z_j; 0].
     """
     z, o = frames.z, frames.o
     N, n, _ = z.shape
@@ -101,8 +101,6 @@ def jacobian_at(frames: Frames, prismatic: np.ndarray, p: np.ndarray, upto: int 
     lin = np.where(prismatic[None, :, None], z, cross(z, p[:, None, :] - o))
     J[:, :3] = np.swapaxes(lin, 1, 2)
     J[:, 3:] = np.swapaxes(np.where(prismatic[None, :, None], 0.0, z), 1, 2)
-    if upto is not None:
-        J[:, :, upto + 1 :] = 0.0
     return J
 
 

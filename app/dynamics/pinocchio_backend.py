@@ -148,4 +148,6 @@ def all_terms(chain: Chain, q: np.ndarray, qd: np.ndarray, qdd: np.ndarray) -> d
         pin.updateFramePlacements(model, data)
         out["J"].append(pin.computeFrameJacobian(model, data, a, pm.tool, frame))
         out["Jdqd"].append(pin.getFrameClassicalAcceleration(model, data, pm.tool, frame).vector)
-    return {k: np.array(v) for k, v in out.items()}
+    B, n = q.shape
+    shapes = {"tau": (B, n), "M": (B, n, n), "c": (B, n), "C": (B, n, n), "g": (B, n), "K": (B,), "P": (B,), "J": (B, 6, n), "Jdqd": (B, 6)}
+    return {k: np.array(v).reshape(shapes[k]) for k, v in out.items()}

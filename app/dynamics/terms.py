@@ -127,17 +127,16 @@ def _lagrange_euler_terms(robot: Robot, q: np.ndarray, qd: np.ndarray, qdd: np.n
     }
 
 
-def _kinematic_terms(robot: Robot, q: np.ndarray, qd: np.ndarray, method: str) -> dict[str, np.ndarray]:
-    """Tool pose, Jacobian and Jdot qd (Pinocchio's own for the reference method)."""
+def _kinematic_terms(robot: Robot, q: np.ndarray, qd: np.ndarray, terms: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+    """Tool pose, and the Jacobian and Jdot qd unless the backend already gave them (Pinocchio does)."""
     chain = robot.chain
     frames = joint_frames(chain, q)
-    p = frames.T_tool[:, :3, 3]
-    if method == "pinocchio":
-        J, Jdqd = pb.tool_kinematics(chain, q, qd)
-    else:
-        J = jacobian_at(frames, chain.prismatic, p)
-        Jdqd = np.einsum("bij,bj->bi", jacobian_dot_at(frames, chain.prismatic, p, qd), qd)
-    return {"J": J, "Jdqd": Jdqd, "T_tool": frames.T_tool}
+    out = {"T_tool": frames.T_tool}
+    if "J" not in terms:
+        p = frames.T_tool[:, :3, 3]
+        out["J"] = jacobian_at(frames, chain.prismatic, p)
+        out["Jdqd"] = np.einsum("bij,bj->bi", jacobian_dot_at(frames, chain.prismatic, p, qd), qd)
+    return out
 
 
 def _backend_terms(robot: Robot, q: np.ndarray, qd: np.ndarray, qdd: np.ndarray, method: str) -> dict[str, np.ndarray]:
@@ -146,8 +145,7 @@ def _backend_terms(robot: Robot, q: np.ndarray, qd: np.ndarray, qdd: np.ndarray,
         return _newton_euler_terms(robot, q, qd, qdd)
     if method == "lagrange_euler":
         return _lagrange_euler_terms(robot, q, qd, qdd)
-    terms = pb.all_terms(robot.chain, q, qd, qdd)
-    return {k: terms[k] for k in ("tau", "M", "c", "g", "C", "K", "P")}
+    return pb.all_terms(robot.chain, q, qd, qdd)
 
 
 def _compute(robot: Robot, q: np.ndarray, qd: np.ndarray, qdd: np.ndarray, method: str, actuators: bool) -> dict:
@@ -156,7 +154,7 @@ def _compute(robot: Robot, q: np.ndarray, qd: np.ndarray, qdd: np.ndarray, metho
     if actuators:
         terms["tau"] = terms["tau"] + act.armature_torque(robot.chain, qdd)
         terms["M"] = terms["M"] + act.armature_matrix(robot.chain)[None]
-    terms.update(_kinematic_terms(robot, q, qd, method))
+    terms.update(_kinematic_terms(robot, q, qd, terms))
     terms["eig"] = np.linalg.eigvalsh(terms["M"])
     if method == "pinocchio" and not actuators:
         terms["qdd_fd"] = pb.forward_dynamics(robot.chain, q, qd, terms["tau"])
